@@ -12,7 +12,9 @@ source); ``--min`` reports the per-call minimum instead (``timeit``'s convention
 change of load hits both. The raw column is the plain Pinocchio call on the same model
 and state (no friction, no checks); the issue asks rtb to stay within 2.5x of it.
 
-``fdyn`` runs on ``nofriction()`` robots (Coulomb friction removed, viscous kept), the
+``fdyn`` is timed twice: as it runs by default ('RK45': scipy's RK45 with rtb's leaner
+step, :mod:`rtb.robot.rk45`) and with ``solver=scipy.integrate.RK45``, scipy's own step,
+which the peer uses too. ``fdyn`` runs on ``nofriction()`` robots (Coulomb friction removed, viscous kept), the
 Toolbox's own recipe: with Coulomb friction the joints that start at rest chatter around
 q̇ = 0 and RK45 needs over a million steps for 5 s, for either toolbox.
 """
@@ -33,7 +35,7 @@ from harness import report, run_peer  # noqa: E402
 TARGETS = {"rne": 4, "inertia": 8, "accel": 8, "gravload": 5, "coriolis": 5}
 RAW_TARGET = 2.5                     # rtb within 2.5x of the raw Pinocchio call
 ROUNDS = 200                         # batches per call (fdyn: FDYN_ROUNDS)
-FDYN_ROUNDS = 20
+FDYN_ROUNDS = 60
 FDYN_TARGET = {"fdyn 5 s (nofriction, RK45)": 10}
 OPS = ("rne", "inertia", "coriolis", "gravload", "accel")
 
@@ -156,11 +158,16 @@ def main() -> None:
         print(f"rtb/raw target ≤{RAW_TARGET}x: " + ("ok" if not over else
                                                   "MISS (" + ", ".join(over) + ")"))
 
+    from scipy.integrate import RK45
+
     p = DH.Puma560().nofriction()
-    ours_fdyn = min_time(lambda: p.fdyn(5.0, p.qz), rounds=FDYN_ROUNDS)[0]
+    ours_fdyn, scipy_fdyn = min_time(lambda: p.fdyn(5.0, p.qz),
+                                     lambda: p.fdyn(5.0, p.qz, solver=RK45),
+                                     rounds=FDYN_ROUNDS)
     steps = len(p.fdyn(5.0, p.qz).t)
     report("fdyn: 5 s of Puma 560 from qz, zero torque",
-           [("fdyn 5 s (nofriction, RK45)", ours_fdyn, peer.get("fdyn"), None)],
+           [("fdyn 5 s (nofriction, RK45)", ours_fdyn, peer.get("fdyn"), None),
+            ("  same, scipy's own RK45 step", scipy_fdyn, peer.get("fdyn"), None)],
            target=FDYN_TARGET)
     print(f"(solver steps: rtb {steps}, peer {peer.get('fdyn_steps', '-')})")
 
