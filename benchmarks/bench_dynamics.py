@@ -14,8 +14,8 @@ and state (no friction, no checks); the issue asks rtb to stay within 2.5x of it
 
 ``fdyn`` is timed twice: as it runs by default ('RK45': scipy's RK45 with rtb's leaner
 step, :mod:`rtb.robot.rk45`) and with ``solver=scipy.integrate.RK45``, scipy's own step,
-which the peer uses too. ``fdyn`` runs on ``nofriction()`` robots (Coulomb friction removed, viscous kept), the
-Toolbox's own recipe: with Coulomb friction the joints that start at rest chatter around
+which the peer uses too. ``fdyn`` runs on ``nofriction()`` robots (Coulomb friction
+removed, viscous kept), the Toolbox's own recipe: with Coulomb friction the joints that start at rest chatter around
 q̇ = 0 and RK45 needs over a million steps for 5 s, for either toolbox.
 """
 

@@ -306,7 +306,7 @@ def integrate(robot, T, q0, torqfun, qd0, solver, dt, progress, solver_args, arg
     if dt is not None:
         dt = _positive_float(dt, "dt", "a number of seconds")
         t_eval = np.arange(int(np.floor(T / dt + 1e-9)) + 1) * dt
-    if isinstance(solver, str) and solver == "RK45":
+    if solver == "RK45":
         from rtb.robot.rk45 import DormandPrince45 as solver     # scipy's RK45, leaner step
     sol = solve_ivp(rhs, (0.0, T), np.r_[q0, qd0], method=solver, t_eval=t_eval,
                     **solver_args)
